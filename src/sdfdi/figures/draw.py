@@ -20,6 +20,7 @@ What the renderer does for every figure, so a spec only names data and roles:
 """
 from __future__ import annotations
 
+import os
 import string
 import textwrap
 from dataclasses import dataclass, field
@@ -64,13 +65,13 @@ def _share_text_metrics() -> None:
 
     metrics._sdfdi = True
     text._get_text_metrics_with_cache = metrics
+    readers: dict = {}          # font file list -> its table reader (below)
     # Text._get_layout looks the font up and reads its OS/2 and hhea tables for every layout call (thousands
     # per batch): keep one table reader per font file list.
     if hasattr(text, "get_font") and hasattr(text, "fontManager"):
         manager = text.fontManager
         find, load = manager._find_fonts_by_props, text.get_font
         fonts: dict = {}
-        readers: dict = {}
 
         class Tables:
             def __init__(self, font):
@@ -102,7 +103,6 @@ def _share_text_metrics() -> None:
         text.fontManager = Manager()
         text.get_font = get_font_cached
 
-
     # Every renderer (each figure's Agg canvas, each PDF) has its own mathtext parser with a 50-entry cache:
     # the same label ("$t$ [s]", "$r_f(k)$ [-]") is parsed again for every figure. Share one cache per output kind.
     from matplotlib import mathtext
@@ -123,6 +123,22 @@ def _share_text_metrics() -> None:
 
         parse_cached._sdfdi = True
         mathtext.MathTextParser._parse_cached = parse_cached
+        shared_parses = shared.cache_clear
+    else:
+        shared_parses = None
+
+    def forget_fonts() -> None:
+        """In a forked process (``sdfdi figure --jobs``): drop the font objects inherited from the parent. They
+        read their font files through file offsets the processes share, so two processes loading glyphs at once
+        read each other's bytes (FT_Load_Glyph: invalid outline). The text metrics (numbers) stay shared."""
+        from matplotlib import font_manager
+
+        font_manager._get_font.cache_clear()
+        readers.clear()
+        if shared_parses is not None:
+            shared_parses()                 # parsed mathtext holds the font objects it was laid out with
+
+    os.register_at_fork(after_in_child=forget_fonts)
 
 
 _share_text_metrics()
@@ -1010,6 +1026,9 @@ def _layout(fig, manifest: Manifest, notes) -> None:
                 outside[i], changed = True, True
         if not changed:
             break
+    # tight_layout leaves a placeholder layout engine, with which every savefig lays the figure out once more
+    # (a full draw without rendering) before drawing it: the layout is final here, so the figure has none
+    fig.set_layout_engine(None)
 
 
 def legend_entries(p: PanelInfo):
