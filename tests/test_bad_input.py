@@ -727,7 +727,10 @@ def test_workflow_stops_at_parse_time_with_the_same_line(built, tmp_path, case):
 @pytest.mark.slow
 def test_F9_a_failing_job_shows_its_one_line_error_and_keeps_the_other_results(built, tmp_path):
     """`snakemake` without --cores loads the default profile; the failing simulation's one-line error is on the
-    console (show-failed-logs), its old outputs are removed by Snakemake, nothing else changes."""
+    console (show-failed-logs), the old outputs of its job (its batch of scenarios) are removed by Snakemake,
+    nothing else changes."""
+    from sdfdi.project import index
+
     work = tmp_path / "w"
     shutil.copytree(built, work, symlinks=True)
     before = snapshot(work / "results")
@@ -737,7 +740,10 @@ def test_F9_a_failing_job_shows_its_one_line_error_and_keeps_the_other_results(b
     assert result.returncode != 0 and "Traceback" not in console
     assert f"error: {EX41}: runs.faulty: scenario ex4_1: run faulty diverged at t = 3.96 s" in console
     after = snapshot(work / "results")
-    untouched = {k: v for k, v in before.items() if "ex4_1" not in k and not k.startswith(("logs/", "benchmarks/"))}
+    [batch] = [ids for ids in index(work).scenario_batches().values() if "ex4_1" in ids]
+    assert all(f"traces/{s}.parquet" not in after for s in batch)          # the failed job's outputs are gone
+    untouched = {k: v for k, v in before.items()
+                 if not any(s in k for s in batch) and not k.startswith(("logs/", "benchmarks/"))}
     assert {k: after.get(k) for k in untouched} == untouched
     assert not [k for k in after if ("/." in k or k.startswith(".")) and ".snakemake_timestamp" not in k], \
         "temporary files left in results/"

@@ -69,9 +69,12 @@ def test_changing_a_scenario_reruns_only_what_depends_on_it(built, tmp_path):
     scenario = work / "config/scenarios/ch4/ex4_2.yaml"
     scenario.write_text(scenario.read_text().replace("value: 3}", "value: 3.5}"))
     planned = _planned(snakemake(work, "-n", "-p", "--rerun-triggers", "mtime"))
-    assert [p for p in planned if p.startswith("sdfdi simulate")] == ["sdfdi simulate config/scenarios/ch4/ex4_2.yaml"]
-    figures = [p for p in planned if p.startswith("sdfdi figure")]
-    assert len(figures) == 1 and "fig4_2.yaml" in figures[0] and "fig3_" not in figures[0], planned
+    [simulate] = [p.split()[2:] for p in planned if p.startswith("sdfdi simulate")]      # its batch: <= 4 of ch4
+    assert "config/scenarios/ch4/ex4_2.yaml" in simulate and len(simulate) <= 4, planned
+    assert all(s.startswith("config/scenarios/ch4/") for s in simulate), planned
+    figures = [p for p in planned if p.startswith("sdfdi figure")]     # the batches drawing those scenarios
+    assert any("fig4_2.yaml" in f for f in figures) and all("fig4_" in f and "fig3_" not in f for f in figures)
+    assert len(figures) <= 2, planned
     assert {p.split()[1] for p in planned} == {"simulate", "figure", "check", "verdicts", "report"}, planned
 
 
@@ -91,8 +94,10 @@ def test_adding_a_scenario_file_adds_its_trace(built, tmp_path):
     text = (work / "config/scenarios/ch4/ex4_2.yaml").read_text().replace("id: ex4_2", "id: ex4_2_larger")
     (work / "config/scenarios/ch4/ex4_2_larger.yaml").write_text(text.replace("value: 3}", "value: 6}"))
     planned = _planned(snakemake(work, "-n", "-p"))
-    assert [p for p in planned if not p.startswith("sdfdi report")] == [
-        "sdfdi simulate config/scenarios/ch4/ex4_2_larger.yaml"], planned
+    simulate = [s for p in planned if p.startswith("sdfdi simulate") for s in p.split()[2:]]
+    assert "config/scenarios/ch4/ex4_2_larger.yaml" in simulate, planned     # with its chapter's batches only
+    assert all(s.startswith("config/scenarios/ch4/") for s in simulate), planned
+    assert {p.split()[1] for p in planned} <= {"simulate", "figure", "check", "verdicts", "report"}, planned
 
 
 def test_the_same_scenario_id_twice_is_an_error(built, tmp_path):
@@ -103,9 +108,13 @@ def test_the_same_scenario_id_twice_is_an_error(built, tmp_path):
 
 
 def test_benchmark_files_time_every_job(built):
-    tsv = sorted((built / "results/benchmarks").rglob("*.tsv"))
-    assert len(tsv) >= len(list((built / "results/traces").glob("*.parquet")))
-    header = tsv[0].read_text().splitlines()[0].split("\t")
+    from sdfdi.project import index
+
+    project = index(built)
+    tsv = {p.relative_to(built / "results/benchmarks").as_posix() for p in (built / "results/benchmarks").rglob("*.tsv")}
+    assert tsv == {f"simulate/{b}.tsv" for b in project.scenario_batches()} | {
+        f"figures/{b}.tsv" for b in project.figure_batches()} | {"checks/report.tsv", "report/report.tsv"}
+    header = (built / "results/benchmarks/report/report.tsv").read_text().splitlines()[0].split("\t")
     assert header[0] == "s" and "cpu_time" in header
 
 

@@ -16,10 +16,13 @@ import time
 from pathlib import Path
 
 import pytest
+import yaml
 
+from tests.conftest import ROOT
 from tests.test_bad_input import SCENARIOS, make_project, smk
 
 pytestmark = pytest.mark.slow
+EXTRA = ("ex4_2_perturbed", "ex4_3", "ex4_6")          # beside make_project's ex4_1 and ex4_2: two batches
 
 
 def _planned(dry_run: str) -> dict[str, int]:
@@ -55,17 +58,33 @@ def _opens(path: Path) -> None:
         assert path.read_text().strip()
 
 
+def _simulated(root: Path, scenarios) -> list[str]:
+    """Scenarios whose simulation job has finished: outputs written and not marked incomplete."""
+    incomplete = _incomplete(root)
+    outputs = {s: [f"results/traces/{s}.parquet", f"results/derived/{s}.json"] for s in scenarios}
+    return [s for s, files in outputs.items()
+            if all((root / f).exists() and f not in incomplete for f in files)]
+
+
 def test_killed_build_resumes_with_only_the_missing_jobs(tmp_path):
+    from sdfdi.project import index
+
     (tmp_path / "p").mkdir()
     root = make_project(tmp_path / "p", workflow=True)
+    for sid in EXTRA:                                     # two simulation batches (of at most 4 scenarios)
+        data = yaml.safe_load((ROOT / f"config/scenarios/ch4/{sid}.yaml").read_text())
+        data["thesis"].pop("figures", None)                 # figures this small project does not have
+        (root / f"config/scenarios/ch4/{sid}.yaml").write_text(yaml.safe_dump(data, sort_keys=False))
+    scenarios = (*SCENARIOS, *EXTRA)
+    batches = {f"simulate_{name}": ids for name, ids in index(root).scenario_batches().items()}
+    assert len(batches) == 2, batches
     env = dict(os.environ, PATH=f"{Path(sys.executable).parent}{os.pathsep}{os.environ.get('PATH', '')}",
                PYTHONPATH=str(root / "src"))
     full = _planned(smk(root, "-n").stdout)
     build = subprocess.Popen([sys.executable, "-m", "snakemake", "--cores", "1"], cwd=root, env=env,
                              stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, start_new_session=True)
-    traces = [root / f"results/traces/{s}.parquet" for s in SCENARIOS]
     start = time.monotonic()
-    while sum(p.exists() for p in traces) < 2 and build.poll() is None and time.monotonic() - start < 120:
+    while not _simulated(root, scenarios) and build.poll() is None and time.monotonic() - start < 120:
         time.sleep(0.01)
     assert build.poll() is None, "the build ended before it could be killed"
     os.killpg(build.pid, signal.SIGKILL)                    # the whole process group: snakemake and its job
@@ -75,22 +94,22 @@ def test_killed_build_resumes_with_only_the_missing_jobs(tmp_path):
     done = {p: p.stat().st_mtime_ns for p in (root / "results").rglob("*")
             if p.is_file() and p.relative_to(root).as_posix() not in incomplete
             and "logs" not in p.parts and "benchmarks" not in p.parts}
-    finished = [s for s in SCENARIOS if all((root / f"results/{d}/{s}.{e}") in done
-                                            for d, e in (("traces", "parquet"), ("derived", "json")))]
-    assert finished, "no simulation had finished when the build was killed"
+    finished = [rule for rule, ids in batches.items() if set(ids) <= set(_simulated(root, scenarios))]
+    assert finished, "no simulation job had finished when the build was killed"
 
     resumed = smk(root, "-n")                             # the dry run plans the missing and incomplete jobs only
     planned = _planned(resumed.stdout)
-    assert planned.get("simulate", 0) == len(SCENARIOS) - len(finished), resumed.stdout[-2000:]
-    assert {k: v for k, v in planned.items() if k != "simulate"} == {k: v for k, v in full.items() if k != "simulate"}
+    assert {r for r in planned if r.startswith("simulate")} == set(batches) - set(finished), resumed.stdout[-2000:]
+    assert {k: v for k, v in planned.items() if not k.startswith("simulate")} == \
+        {k: v for k, v in full.items() if not k.startswith("simulate")}
 
     locked = smk(root)                                    # SIGKILL left the lock: Snakemake says how to release it
     assert locked.returncode != 0 and "--unlock" in locked.stdout + locked.stderr
     assert smk(root, "--unlock").returncode == 0
     result = smk(root, cores=False)                       # the default profile: cores, rerun-incomplete
     assert result.returncode == 0, result.stdout[-3000:] + result.stderr[-3000:]
-    assert sum(f"Simulating scenario {s}" in result.stdout + result.stderr for s in SCENARIOS) == \
-        len(SCENARIOS) - len(finished)
+    rerun = [rule for rule, ids in batches.items() if f"Simulating scenarios {', '.join(ids)}" in result.stdout + result.stderr]
+    assert rerun == [rule for rule in batches if rule not in finished], rerun
 
     for path, mtime in done.items():                      # nothing that had finished was redone
         assert path.stat().st_mtime_ns == mtime, path

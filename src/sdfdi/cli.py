@@ -1,7 +1,7 @@
 """The ``sdfdi`` command line, called by every Snakemake rule (and usable without Snakemake).
 
     sdfdi validate [FILE...]                                    check the configuration (all of it by default)
-    sdfdi simulate SCENARIO.yaml --trace T.parquet --derived D.json
+    sdfdi simulate SCENARIO.yaml... --trace T.parquet... --derived D.json...   (in the same order)
     sdfdi figure FIG.yaml... --traces DIR --derived DIR --outdir DIR [--formats png pdf] [--documented DOC.yaml...]
     sdfdi legend --png docs/figures/legend.png                  the legend sheet of every figure role
     sdfdi check DOC.yaml... --derived DIR --csv report.csv --md report.md
@@ -30,13 +30,18 @@ def _simulate(args) -> None:
     from . import scenario as sc
     from .traceio import write_json, write_trace
 
-    data = sc.load(args.scenario)
-    result, derived = sc.simulate(data)                # guards: finite values, memory budget (before output)
-    write_trace(result, args.trace, scenario_id=data.id, scenario_hash=sc.scenario_hash(data))
-    write_json(derived, args.derived)
-    for run, where in (derived.get("divergence") or {}).get("diverged", {}).items():
-        print(f"{args.scenario}: run {run}: " + ("declared to diverge, stayed finite" if where is None else
-              f"diverged at t = {where['time']:g} s ({where['column']}), as declared expected"))
+    if not len(args.scenarios) == len(args.trace) == len(args.derived):
+        raise SystemExit(f"error: {len(args.scenarios)} scenarios need as many --trace and --derived files "
+                         f"(got {len(args.trace)} and {len(args.derived)})")
+    loaded = [(path, sc.load(path)) for path in args.scenarios]      # every scenario valid before any output
+    for (path, data), trace, derived_file in zip(loaded, args.trace, args.derived):
+        result, derived = sc.simulate(data)            # guards: finite values, memory budget (before output)
+        write_trace(result, trace, scenario_id=data.id, scenario_hash=sc.scenario_hash(data))
+        write_json(derived, derived_file)
+        print(f"{path}: wrote {trace} and {derived_file}")
+        for run, where in (derived.get("divergence") or {}).get("diverged", {}).items():
+            print(f"{path}: run {run}: " + ("declared to diverge, stayed finite" if where is None else
+                  f"diverged at t = {where['time']:g} s ({where['column']}), as declared expected"))
 
 
 def _figure(args) -> None:
@@ -104,10 +109,10 @@ def _report(args) -> None:
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(prog="sdfdi", description=__doc__.split("\n\n")[0])
     sub = parser.add_subparsers(dest="command", required=True)
-    p = sub.add_parser("simulate", help="run a scenario: trace (parquet) + derived quantities (json)")
-    p.add_argument("scenario")
-    p.add_argument("--trace", required=True)
-    p.add_argument("--derived", required=True)
+    p = sub.add_parser("simulate", help="run scenarios: trace (parquet) + derived quantities (json) of each")
+    p.add_argument("scenarios", nargs="+")
+    p.add_argument("--trace", nargs="+", required=True, help="one parquet file per scenario, in their order")
+    p.add_argument("--derived", nargs="+", required=True, help="one json file per scenario, in their order")
     p.set_defaults(func=_simulate)
     p = sub.add_parser("figure", help="draw thesis figures from traces and derived quantities")
     p.add_argument("figures", nargs="+")

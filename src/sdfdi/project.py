@@ -21,6 +21,9 @@ from pathlib import Path
 from .scenario import ScenarioError, discover, read_yaml, validate
 
 FIGURE_ID = re.compile(r"^fig([0-9]+)_([0-9]+)$")
+# Ids per simulation or figure job: a job pays 0.4-0.8 s of imports (numpy, scipy, pyarrow, jsonschema;
+# matplotlib and its PDF backend), shared by its batch; one changed scenario or spec reruns at most 4.
+BATCH_SIZE = 4
 
 
 @dataclass(frozen=True)
@@ -51,6 +54,7 @@ class Index:
     readings: dict[str, dict] = field(default_factory=dict)
     skipped: dict[str, str] = field(default_factory=dict)
     claims: dict[str, tuple[str, ...]] = field(default_factory=dict)   # figure id -> scenarios of its documented claims
+    documented_figures: dict[str, tuple[str, ...]] = field(default_factory=dict)   # documented file -> figures named
 
     def figures_by_chapter(self) -> dict[str, list[str]]:
         out: dict[str, list[str]] = {}
@@ -58,16 +62,44 @@ class Index:
             out.setdefault(self.figures[fid].chapter, []).append(fid)
         return out
 
-    def figure_batches(self, size: int = 8) -> dict[str, list[str]]:
-        """Each chapter's figures in consecutive batches of at most ``size`` (sizes as equal as possible), named
-        ch<N> or ch<N>_<i>: one figure job per batch (one process's imports shared by its figures)."""
+    def documented_for(self, figure_ids) -> list[Path]:
+        """The documented files a figure batch's notes come from (:func:`sdfdi.figures.data.claims`): those with
+        an entry that names one of the figures or belongs to a scenario they draw."""
+        ids = set(figure_ids)
+        drawn = {s for fid in ids for s in (*self.figures[fid].traces, *self.figures[fid].derived)}
+        return [path for stem, path in sorted(self.documented.items())
+                if ids & set(self.documented_figures.get(stem, ())) or drawn & set(self.documented_scenarios[stem])]
+
+    def scenarios_by_chapter(self) -> dict[str, list[str]]:
+        """ch<N> (the scenario's folder) -> its scenario ids, sorted."""
         out: dict[str, list[str]] = {}
-        for chapter, ids in self.figures_by_chapter().items():
-            n = -(-len(ids) // size)
-            bounds = [round(i * len(ids) / n) for i in range(n + 1)]
-            for i in range(n):
-                out[chapter if n == 1 else f"{chapter}_{i + 1}"] = ids[bounds[i]:bounds[i + 1]]
+        for sid in sorted(self.scenarios):
+            out.setdefault(self.scenarios[sid].parent.name, []).append(sid)
         return out
+
+    def figure_batches(self, size: int = BATCH_SIZE) -> dict[str, list[str]]:
+        """Each chapter's figures in consecutive batches of at most ``size``: one figure job per batch."""
+        return batches(self.figures_by_chapter(), size)
+
+    def scenario_batches(self, size: int = BATCH_SIZE) -> dict[str, list[str]]:
+        """Each chapter's scenarios in consecutive batches of at most ``size``: one simulation job per batch."""
+        return batches(self.scenarios_by_chapter(), size)
+
+
+def batches(groups: dict[str, list[str]], size: int) -> dict[str, list[str]]:
+    """Each group's ids in consecutive batches of at most ``size`` (sizes as equal as possible), named
+    <group> or <group>_<i>: one job per batch, so that one process's imports serve several ids.
+
+    >>> batches({"ch4": ["a", "b", "c", "d", "e"], "ch5": ["f"]}, 4)
+    {'ch4_1': ['a', 'b'], 'ch4_2': ['c', 'd', 'e'], 'ch5': ['f']}
+    """
+    out: dict[str, list[str]] = {}
+    for group, ids in groups.items():
+        n = -(-len(ids) // size)
+        bounds = [round(i * len(ids) / n) for i in range(n + 1)]
+        for i in range(n):
+            out[group if n == 1 else f"{group}_{i + 1}"] = ids[bounds[i]:bounds[i + 1]]
+    return out
 
 
 def figure_order(figure_id: str) -> tuple[int, ...]:
@@ -446,13 +478,16 @@ def _index(root: Path, chapters, store: "_Cache") -> Index:
             documented[path.stem] = path
             documented_scenarios[path.stem] = used
     claims: dict[str, set[str]] = {}
+    named: dict[str, set[str]] = {}
     for path, entries in loaded.items():
         if path.stem in documented:
             for entry in entries:
                 for fid in entry.get("figure", []):
                     claims.setdefault(fid, set()).add(entry["scenario"])
+                    named.setdefault(path.stem, set()).add(fid)
     return Index(root, scenarios, figures, documented, documented_scenarios, kinds, readings, skipped,
-                 {fid: tuple(sorted(s)) for fid, s in claims.items()})
+                 {fid: tuple(sorted(s)) for fid, s in claims.items()},
+                 {stem: tuple(sorted(f)) for stem, f in named.items()})
 
 
 KINDS = {"scenarios": "scenario", "figures": "figure", "documented": "documented", "campaigns": "campaign"}

@@ -7,6 +7,7 @@ from pathlib import Path
 # (an environment setting, so the rule code does not depend on the interpreter's path).
 os.environ["PATH"] = os.pathsep.join([str(Path(sys.executable).parent), os.environ.get("PATH", "")])
 
+import sdfdi
 from sdfdi.project import check_config, code_files, index
 from sdfdi.scenario import ScenarioError
 
@@ -20,7 +21,8 @@ except Exception as err:            # anything else still one line, naming what 
 
 SCENARIOS = {sid: str(path) for sid, path in PROJECT.scenarios.items()}
 FIGURES = PROJECT.figures
-FIGURE_BATCHES = PROJECT.figure_batches(size=4)   # one figure job per batch
+SCENARIO_BATCHES = PROJECT.scenario_batches()   # one simulation job per batch (sdfdi.project.BATCH_SIZE)
+FIGURE_BATCHES = PROJECT.figure_batches()       # one figure job per batch
 DOCUMENTED = sorted(str(p) for p in PROJECT.documented.values())
 READINGS = ["config/readings.yaml"] if Path("config/readings.yaml").exists() else []
 
@@ -29,9 +31,28 @@ def figure_targets():
     return [f"results/figures/{fid}.{ext}" for fid in sorted(FIGURES) for ext in config["formats"]]
 
 
-def simulation_code(wildcards):
-    """The modules and schemas a scenario's simulation depends on (its runner and plant, transitively)."""
-    return code_files(PROJECT.kinds[wildcards.scenario])
+def simulation_code(ids):
+    """The modules and schemas the simulation of scenarios ``ids`` depends on (runners and plants, transitively)."""
+    return code_files(sorted({key for sid in ids for key in PROJECT.kinds[sid]}))
+
+
+onstart:
+    # Byte-compile the package once per build (~0.3 s, and only what changed): every job imports it, and where
+    # PYTHONDONTWRITEBYTECODE is set (CI images set it) each job would compile its modules again (~0.1 s a job).
+    import compileall
+
+    compileall.compile_dir(str(Path(sdfdi.__file__).parent), quiet=2)
+
+
+onsuccess:
+    # Snakemake 9's scheduler arms a 1 s threading.Timer (its job rate limiter) each time it starts jobs, and the
+    # interpreter waits for the last one before exiting: every build that ran a job ends ~1 s late. All jobs are
+    # done here, so nothing is left for those timers to wake: cancel them (a rebuild of one figure: 4.7 -> 3.7 s).
+    import threading
+
+    for timer in threading.enumerate():
+        if isinstance(timer, threading.Timer) and timer.function.__module__.startswith("snakemake.scheduling"):
+            timer.cancel()
 
 
 FIGURE_CODE = code_files(("figure",))

@@ -38,12 +38,10 @@ for _batch, _ids in FIGURE_BATCHES.items():
             traces=sorted({f"results/traces/{s}.parquet" for f in _ids for s in FIGURES[f].traces}),
             derived=sorted({f"results/derived/{s}.json" for f in _ids
                             for s in (*FIGURES[f].derived, *FIGURES[f].traces, *PROJECT.claims.get(f, ()))}),
-            documented=DOCUMENTED,
+            documented=[str(p) for p in PROJECT.documented_for(_ids)],
             code=FIGURE_CODE,
         output:
             _figure_outputs(_ids),
-        params:
-            formats=" ".join(config["formats"]),
         log:
             f"results/logs/figures/{_batch}.log",
         benchmark:
@@ -52,5 +50,5 @@ for _batch, _ids in FIGURE_BATCHES.items():
             f"Drawing figures {', '.join(_ids)}"
         shell:
             "sdfdi figure {input.specs} --traces results/traces --derived results/derived "
-            "--documented {input.documented} --outdir results/figures --formats {params.formats} "
-            "> {log} 2>&1"
+            "--documented {input.documented} --outdir results/figures "
+            f"--formats {' '.join(config['formats'])} > {{log}} 2>&1"

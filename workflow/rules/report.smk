@@ -1,3 +1,8 @@
+# Settings are written into the commands (f-strings), not passed as params: with a params rerun trigger every
+# Snakemake run, a no-op too, imports pandas to hash them (0.35 s).
+_campaigns = sorted(CAMPAIGNS) if config["campaigns"] else []
+
+
 rule report:
     """The HTML reproduction report: figures with captions, claims, checks, readings, assumptions (results/report/)."""
     input:
@@ -19,9 +24,6 @@ rule report:
         "results/benchmarks/report/report.tsv"
     message:
         "Writing the reproduction report {output.html}"
-    params:
-        chapters=" ".join(config["chapters"]),
-        campaigns=" ".join(sorted(CAMPAIGNS)) if config["campaigns"] else "",
     shell:
-        "sdfdi report --results results --config config --html {output.html} --chapters {params.chapters} "
-        "--campaigns {params.campaigns} > {log} 2>&1"
+        "sdfdi report --results results --config config --html {output.html} "
+        f"--chapters {' '.join(config['chapters'])} --campaigns {' '.join(_campaigns)} > {{log}} 2>&1"

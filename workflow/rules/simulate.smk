@@ -1,18 +1,22 @@
-rule simulate:
-    """Run one scenario: its trace (all runs) and its derived quantities."""
-    input:
-        scenario=lambda wc: SCENARIOS[wc.scenario],
-        code=simulation_code,
-    output:
-        trace="results/traces/{scenario}.parquet",
-        derived="results/derived/{scenario}.json",
-    log:
-        "results/logs/simulate/{scenario}.log",
-    benchmark:
-        "results/benchmarks/simulate/{scenario}.tsv"
-    message:
-        "Simulating scenario {wildcards.scenario}"
-    wildcard_constraints:
-        scenario="[a-z0-9_]+",
-    shell:
-        "sdfdi simulate {input.scenario} --trace {output.trace} --derived {output.derived} > {log} 2>&1"
+# One job simulates a batch of at most 4 scenarios of one chapter (a job pays ~0.4 s of imports: numpy,
+# scipy.linalg, jsonschema, pyarrow), writing each scenario's trace (all its runs) and derived quantities.
+# A changed scenario, or a changed module of its runner or plant, reruns its batch only.
+for _batch, _ids in SCENARIO_BATCHES.items():
+
+    rule:
+        name:
+            f"simulate_{_batch}"
+        input:
+            scenarios=[SCENARIOS[s] for s in _ids],
+            code=simulation_code(_ids),
+        output:
+            traces=[f"results/traces/{s}.parquet" for s in _ids],
+            derived=[f"results/derived/{s}.json" for s in _ids],
+        log:
+            f"results/logs/simulate/{_batch}.log",
+        benchmark:
+            f"results/benchmarks/simulate/{_batch}.tsv"
+        message:
+            f"Simulating scenarios {', '.join(_ids)}"
+        shell:
+            "sdfdi simulate {input.scenarios} --trace {output.traces} --derived {output.derived} > {log} 2>&1"
