@@ -95,7 +95,7 @@ def context(root: Path, results: Path, page_dir: Path, commit: str, chapters=(),
     from .project import index
     from .scenario import read_yaml
 
-    idx = index(root, chapters)
+    idx = index(root, chapters, cache=True)      # the Snakefile's checks of unchanged files (sdfdi.project._Cache)
     with (results / "checks" / "report.csv").open(newline="") as f:
         rows = list(csv.DictReader(f))
     derived = {s: read_json(results / "derived" / f"{s}.json") for s in idx.scenarios
@@ -190,7 +190,7 @@ def build(results, config, out, chapters=(), campaigns=()) -> Path:
     images = out.parent / "figures"
     shutil.rmtree(images, ignore_errors=True)
     images.mkdir(parents=True)
-    for fid in index(root, chapters).figures:
+    for fid in index(root, chapters, cache=True).figures:
         png = results / "figures" / f"{fid}.png"
         if png.exists():
             shutil.copy2(png, images / png.name)
