@@ -1,7 +1,8 @@
 """Benchmark: the full Snakemake build on a fresh copy of the project, timed by the build itself.
 
-Cold build, a no-op and the rebuild after one figure spec changes, wall time each; then the per-rule
-CPU time and the slowest jobs from the `benchmark:` files every rule writes (results/benchmarks/).
+Cold build, no-ops and the rebuild after one figure spec changes (five specs), wall time each, beside a
+fixed reference loop; then the per-rule CPU time and the slowest jobs from the `benchmark:` files every
+rule writes (results/benchmarks/).
 
     python benchmarks/bench_build.py
 """
@@ -34,6 +35,19 @@ def job_times(results: Path) -> dict[str, list[tuple[str, float, float]]]:
     return out
 
 
+def reference() -> float:
+    """Seconds of a fixed pure-Python loop: how fast this machine is right now (shared machines drift by
+    10-20 % within an hour; compare build times with this beside them)."""
+    t0 = time.perf_counter()
+    total = 0
+    for i in range(5_000_000):
+        total += i
+    return time.perf_counter() - t0
+
+
+EDITED = ("fig2_5", "fig3_4", "fig4_1", "fig5_3", "fig6_6")      # one spec of each data chapter's batches
+
+
 def main() -> None:
     with tempfile.TemporaryDirectory() as tmp:
         work = Path(tmp)
@@ -44,18 +58,25 @@ def main() -> None:
         env = dict(os.environ, PYTHONPATH=str(work / "src"),
                    PATH=f"{Path(sys.executable).parent}{os.pathsep}{os.environ['PATH']}")
         snakemake = [str(Path(sys.executable).parent / "snakemake"), "-q"]
+        ref = reference()
         cold = timed(snakemake, work, env)
-        noop = timed(snakemake, work, env)
-        spec = work / "config/figures/fig3_4.yaml"
-        spec.write_text(spec.read_text() + "# edited\n")           # a newer spec: its chapter's figures redraw
-        one = timed(snakemake, work, env)
         times = job_times(work / "results")
         figures = len(list((work / "results/figures").glob("*.png")))
+        noop = [timed(snakemake, work, env) for _ in range(3)]
+        edits = {}
+        for fid in EDITED:                                  # a newer spec redraws its batch (<= 4 figures)
+            spec = work / f"config/figures/{fid}.yaml"
+            text = spec.read_text()
+            spec.write_text(text + "# edited\n")
+            edits[fid] = timed(snakemake, work, env)
+            spec.write_text(text)
+            timed(snakemake, work, env)
     jobs = sum(len(v) for v in times.values())
+    print(f"machine reference loop:  {ref:6.2f} s")
     print(f"cold build:              {cold:6.1f} s  ({jobs} jobs, {figures} figures)")
-    print(f"no-op build:             {noop:6.1f} s")
-    print(f"one figure spec changed: {one:6.1f} s")
-    print("per rule (from results/benchmarks): jobs, wall s, CPU s")
+    print(f"no-op build:             {min(noop):6.2f}-{max(noop):.2f} s")
+    print("one figure spec changed: " + ", ".join(f"{fid} {t:.1f} s" for fid, t in edits.items()))
+    print("per rule (from results/benchmarks): jobs, wall s, CPU s (psutil samples: jobs under ~1 s read 0)")
     for rule, rows in sorted(times.items()):
         print(f"  {rule:10s} {len(rows):3d} {sum(r[1] for r in rows):7.1f} {sum(r[2] for r in rows):7.1f}")
     slowest = sorted((r for rows in times.values() for r in rows), key=lambda r: -r[1])[:6]

@@ -37,7 +37,7 @@ def simulation_code(ids):
 
 
 onstart:
-    # Byte-compile the package once per build (~0.3 s, and only what changed): every job imports it, and where
+    # Byte-compile the package once per build (0.2 s, then only what changed): every job imports it, and where
     # PYTHONDONTWRITEBYTECODE is set (CI images set it) each job would compile its modules again (~0.1 s a job).
     import compileall
 

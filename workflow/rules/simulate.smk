@@ -12,6 +12,9 @@ for _batch, _ids in SCENARIO_BATCHES.items():
         output:
             traces=[f"results/traces/{s}.parquet" for s in _ids],
             derived=[f"results/derived/{s}.json" for s in _ids],
+        resources:
+            mem_mb=4000,  # a Slurm job's request (workflow/profiles/slurm); locally no limit is set
+            runtime=30,
         log:
             f"results/logs/simulate/{_batch}.log",
         benchmark:

@@ -34,9 +34,5 @@ set-resources:
     mem_mb: 2000
     runtime: 10
     cpus_per_task: 1
-  simulate:
-    mem_mb: 4000
-    runtime: 30
-    cpus_per_task: 1
 set-threads:
   campaign_chunk: 1
