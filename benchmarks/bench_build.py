@@ -26,6 +26,13 @@ def timed(cmd, cwd, env) -> float:
     return time.perf_counter() - t0
 
 
+def span(results: Path) -> float:
+    """First job start to last job end, from the benchmark files (each written when its job ends)."""
+    ends = {tsv: tsv.stat().st_mtime for tsv in (results / "benchmarks").rglob("*.tsv")}
+    starts = [end - float(next(csv.DictReader(tsv.open(), delimiter="\t"))["s"]) for tsv, end in ends.items()]
+    return max(ends.values()) - min(starts)
+
+
 def job_times(results: Path) -> dict[str, list[tuple[str, float, float]]]:
     """rule -> [(job, wall s, cpu s)] from results/benchmarks/<rule>/<job>.tsv."""
     out: dict[str, list] = {}
@@ -60,6 +67,7 @@ def main() -> None:
         snakemake = [str(Path(sys.executable).parent / "snakemake"), "-q"]
         ref = reference()
         cold = timed(snakemake, work, env)
+        jobs_span = span(work / "results")
         times = job_times(work / "results")
         figures = len(list((work / "results/figures").glob("*.png")))
         noop = [timed(snakemake, work, env) for _ in range(3)]
@@ -73,7 +81,8 @@ def main() -> None:
             timed(snakemake, work, env)
     jobs = sum(len(v) for v in times.values())
     print(f"machine reference loop:  {ref:6.2f} s")
-    print(f"cold build:              {cold:6.1f} s  ({jobs} jobs, {figures} figures)")
+    print(f"cold build:              {cold:6.1f} s  ({jobs} jobs, {figures} figures; "
+          f"first job start to last job end {jobs_span:.1f} s)")
     print(f"no-op build:             {min(noop):6.2f}-{max(noop):.2f} s")
     print("one figure spec changed: " + ", ".join(f"{fid} {t:.1f} s" for fid, t in edits.items()))
     print("per rule (from results/benchmarks): jobs, wall s, CPU s (psutil samples: jobs under ~1 s read 0)")
