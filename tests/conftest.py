@@ -30,6 +30,19 @@ def snakemake(workdir: Path, *args: str, module: bool = True) -> subprocess.Comp
                           capture_output=True, text=True)
 
 
+def batches(root: Path) -> tuple[dict[str, list[str]], dict[str, list[str]]]:
+    """(simulation batches, figure batches) of the project at root, as its Snakefile forms them: batch name
+    (ch<N> or ch<N>_<i>; rules simulate_<name>, figures_<name>) -> ids."""
+    import yaml
+
+    from sdfdi.project import check_config, index
+
+    config = check_config(yaml.safe_load((root / "config" / "config.yaml").read_text()), root=root)
+    project = index(root, chapters=config["chapters"])
+    return (project.scenario_batches(config["batch"]["scenarios"]),
+            project.figure_batches(config["batch"]["figures"]))
+
+
 def write_scenario(tmp_path: Path, data: dict, name: str = "case") -> Path:
     """Write a scenario mapping as <name>.yaml (its id set to match) and return the path."""
     import yaml

@@ -432,6 +432,8 @@ CASES = [
          "no folder config/scenarios/ch9"),
     Case("config_not_yaml", write(CONF, "formats: [png\n"), CONF, "<top>", "not valid YAML"),
     Case("config_unknown_key", write(CONF, "formats: [png]\nchapter: [ch4]\n"), CONF, "<top>", "unknown key(s)"),
+    Case("config_batch_zero", write(CONF, "formats: [png]\nbatch: {scenarios: 0}\n"), CONF, "batch.scenarios",
+         "0 is less than the minimum of 1"),
     # --- duplicate scenarios (F5) -------------------------------------------------------------------------
     Case("F5_duplicate_scenario_id", copy(EX42, "config/scenarios/ch3/ex4_2.yaml"), EX42, "id",
          "scenario id 'ex4_2' is also defined by"),
@@ -729,7 +731,7 @@ def test_F9_a_failing_job_shows_its_one_line_error_and_keeps_the_other_results(b
     """`snakemake` without --cores loads the default profile; the failing simulation's one-line error is on the
     console (show-failed-logs), the old outputs of its job (its batch of scenarios) are removed by Snakemake,
     nothing else changes."""
-    from sdfdi.project import index
+    from tests.conftest import batches
 
     work = tmp_path / "w"
     shutil.copytree(built, work, symlinks=True)
@@ -740,7 +742,7 @@ def test_F9_a_failing_job_shows_its_one_line_error_and_keeps_the_other_results(b
     assert result.returncode != 0 and "Traceback" not in console
     assert f"error: {EX41}: runs.faulty: scenario ex4_1: run faulty diverged at t = 3.96 s" in console
     after = snapshot(work / "results")
-    [batch] = [ids for ids in index(work).scenario_batches().values() if "ex4_1" in ids]
+    [batch] = [ids for ids in batches(work)[0].values() if "ex4_1" in ids]
     assert all(f"traces/{s}.parquet" not in after for s in batch)          # the failed job's outputs are gone
     untouched = {k: v for k, v in before.items()
                  if not any(s in k for s in batch) and not k.startswith(("logs/", "benchmarks/"))}

@@ -10,7 +10,8 @@ import shutil
 
 import pytest
 
-from tests.conftest import BASELINES, ROOT, pipeline_env, snakemake
+from sdfdi.project import index
+from tests.conftest import BASELINES, ROOT, batches, pipeline_env, snakemake
 
 pytestmark = pytest.mark.pipeline
 RMS_TOLERANCE = 1.0   # on the 0-255 scale (matplotlib.testing.compare)
@@ -50,8 +51,6 @@ def test_every_deviation_carries_the_readings_tried(built):
 
 
 def test_every_data_figure_has_a_documented_claim(built):
-    from sdfdi.project import index
-
     rows = list(csv.DictReader((built / "results/checks/report.csv").open()))
     claimed = {f for r in rows for f in r["figure"].split()}
     data = {fid for fid, fig in index(built).figures.items() if fig.spec["kind"] == "data"}
@@ -69,12 +68,16 @@ def test_changing_a_scenario_reruns_only_what_depends_on_it(built, tmp_path):
     scenario = work / "config/scenarios/ch4/ex4_2.yaml"
     scenario.write_text(scenario.read_text().replace("value: 3}", "value: 3.5}"))
     planned = _planned(snakemake(work, "-n", "-p", "--rerun-triggers", "mtime"))
-    [simulate] = [p.split()[2:] for p in planned if p.startswith("sdfdi simulate")]      # its batch: <= 4 of ch4
-    assert "config/scenarios/ch4/ex4_2.yaml" in simulate and len(simulate) <= 4, planned
-    assert all(s.startswith("config/scenarios/ch4/") for s in simulate), planned
-    figures = [p for p in planned if p.startswith("sdfdi figure")]     # the batches drawing those scenarios
-    assert any("fig4_2.yaml" in f for f in figures) and all("fig4_" in f and "fig3_" not in f for f in figures)
-    assert len(figures) <= 2, planned
+    simulations, figure_batches = batches(work)
+    [batch] = [ids for ids in simulations.values() if "ex4_2" in ids]
+    [simulate] = [p.split()[2:] for p in planned if p.startswith("sdfdi simulate")]      # its batch only
+    assert simulate == [f"config/scenarios/ch4/{s}.yaml" for s in batch], planned
+    project = index(work)
+    drawing = [ids for ids in figure_batches.values()                     # the figure batches drawing one of them
+               if any(set(batch) & {*project.figures[f].traces, *project.figures[f].derived,
+                                    *project.claims.get(f, ())} for f in ids)]
+    figures = [[w.split("/")[-1][:-5] for w in p.split()[2:]] for p in planned if p.startswith("sdfdi figure")]
+    assert sorted(figures) == sorted(drawing) and any("fig4_2" in ids for ids in figures), planned
     assert {p.split()[1] for p in planned} == {"simulate", "figure", "check", "verdicts", "report"}, planned
 
 
@@ -108,12 +111,10 @@ def test_the_same_scenario_id_twice_is_an_error(built, tmp_path):
 
 
 def test_benchmark_files_time_every_job(built):
-    from sdfdi.project import index
-
-    project = index(built)
+    simulations, figures = batches(built)
     tsv = {p.relative_to(built / "results/benchmarks").as_posix() for p in (built / "results/benchmarks").rglob("*.tsv")}
-    assert tsv == {f"simulate/{b}.tsv" for b in project.scenario_batches()} | {
-        f"figures/{b}.tsv" for b in project.figure_batches()} | {"checks/report.tsv", "report/report.tsv"}
+    assert tsv == {f"simulate/{b}.tsv" for b in simulations} | {f"figures/{b}.tsv" for b in figures} | {
+        "checks/report.tsv", "report/report.tsv"}
     header = (built / "results/benchmarks/report/report.tsv").read_text().splitlines()[0].split("\t")
     assert header[0] == "s" and "cpu_time" in header
 
@@ -208,8 +209,6 @@ def test_snakemake_report_lists_every_figure_with_its_caption(built, tmp_path):
     import subprocess
     import sys
     import zipfile
-
-    from sdfdi.project import index
 
     out = tmp_path / "report.zip"
     result = subprocess.run([sys.executable, "-m", "snakemake", "--report", str(out)], cwd=built,

@@ -19,10 +19,11 @@ import pytest
 import yaml
 
 from tests.conftest import ROOT
+from tests.conftest import batches as project_batches
 from tests.test_bad_input import SCENARIOS, make_project, smk
 
 pytestmark = pytest.mark.slow
-EXTRA = ("ex4_2_perturbed", "ex4_3", "ex4_6")          # beside make_project's ex4_1 and ex4_2: two batches
+EXTRA = ("ex4_2_perturbed", "ex4_3", "ex4_6")          # beside make_project's ex4_1 and ex4_2
 
 
 def _planned(dry_run: str) -> dict[str, int]:
@@ -67,17 +68,17 @@ def _simulated(root: Path, scenarios) -> list[str]:
 
 
 def test_killed_build_resumes_with_only_the_missing_jobs(tmp_path):
-    from sdfdi.project import index
-
     (tmp_path / "p").mkdir()
     root = make_project(tmp_path / "p", workflow=True)
-    for sid in EXTRA:                                     # two simulation batches (of at most 4 scenarios)
+    with (root / "config/config.yaml").open("a") as f:
+        f.write("batch: {scenarios: 2}\n")                # three simulation jobs, two of two scenarios
+    for sid in EXTRA:
         data = yaml.safe_load((ROOT / f"config/scenarios/ch4/{sid}.yaml").read_text())
         data["thesis"].pop("figures", None)                 # figures this small project does not have
         (root / f"config/scenarios/ch4/{sid}.yaml").write_text(yaml.safe_dump(data, sort_keys=False))
     scenarios = (*SCENARIOS, *EXTRA)
-    batches = {f"simulate_{name}": ids for name, ids in index(root).scenario_batches().items()}
-    assert len(batches) == 2, batches
+    batches = {f"simulate_{name}": ids for name, ids in project_batches(root)[0].items()}
+    assert len(batches) == 3 and max(map(len, batches.values())) == 2, batches
     env = dict(os.environ, PATH=f"{Path(sys.executable).parent}{os.pathsep}{os.environ.get('PATH', '')}",
                PYTHONPATH=str(root / "src"))
     full = _planned(smk(root, "-n").stdout)

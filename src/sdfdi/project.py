@@ -21,9 +21,6 @@ from pathlib import Path
 from .scenario import ScenarioError, discover, read_yaml, validate
 
 FIGURE_ID = re.compile(r"^fig([0-9]+)_([0-9]+)$")
-# Ids per simulation or figure job: a job pays 0.4-0.8 s of imports (numpy, scipy, pyarrow, jsonschema;
-# matplotlib and its PDF backend), shared by its batch; one changed scenario or spec reruns at most 4.
-BATCH_SIZE = 4
 
 
 @dataclass(frozen=True)
@@ -77,12 +74,14 @@ class Index:
             out.setdefault(self.scenarios[sid].parent.name, []).append(sid)
         return out
 
-    def figure_batches(self, size: int = BATCH_SIZE) -> dict[str, list[str]]:
-        """Each chapter's figures in consecutive batches of at most ``size``: one figure job per batch."""
+    def figure_batches(self, size: int) -> dict[str, list[str]]:
+        """Each chapter's figures in consecutive batches of at most ``size`` (config.yaml batch.figures): one
+        figure job per batch."""
         return batches(self.figures_by_chapter(), size)
 
-    def scenario_batches(self, size: int = BATCH_SIZE) -> dict[str, list[str]]:
-        """Each chapter's scenarios in consecutive batches of at most ``size``: one simulation job per batch."""
+    def scenario_batches(self, size: int) -> dict[str, list[str]]:
+        """Each chapter's scenarios in consecutive batches of at most ``size`` (config.yaml batch.scenarios): one
+        simulation job per batch."""
         return batches(self.scenarios_by_chapter(), size)
 
 

@@ -21,8 +21,8 @@ except Exception as err:            # anything else still one line, naming what 
 
 SCENARIOS = {sid: str(path) for sid, path in PROJECT.scenarios.items()}
 FIGURES = PROJECT.figures
-SCENARIO_BATCHES = PROJECT.scenario_batches()   # one simulation job per batch (sdfdi.project.BATCH_SIZE)
-FIGURE_BATCHES = PROJECT.figure_batches()       # one figure job per batch
+SCENARIO_BATCHES = PROJECT.scenario_batches(config["batch"]["scenarios"])   # one simulation job per batch
+FIGURE_BATCHES = PROJECT.figure_batches(config["batch"]["figures"])         # one figure job per batch
 DOCUMENTED = sorted(str(p) for p in PROJECT.documented.values())
 READINGS = ["config/readings.yaml"] if Path("config/readings.yaml").exists() else []
 

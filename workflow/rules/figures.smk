@@ -1,5 +1,5 @@
-# One job draws a batch of at most 4 figures of one chapter (a job pays ~0.6 s of imports and warm-up: numpy,
-# matplotlib, pyarrow, fonts), so one changed spec redraws at most 4 figures.
+# One job draws a batch of consecutive figures of one chapter (config.yaml batch.figures, 4: a job pays ~0.6 s of
+# imports and warm-up: numpy, matplotlib, pyarrow, fonts), so one changed spec redraws at most 4 figures.
 # Figure jobs only read traces, derived quantities and the documented values: restyling never reruns a simulation.
 # Events (fault onset, alarm, ...) come from the derived file of every scenario a figure draws. A figure notes its
 # documented claims that are not reproduced, checked in the job itself (the check rule's comparison) from the

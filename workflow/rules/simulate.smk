@@ -1,6 +1,6 @@
-# One job simulates a batch of at most 4 scenarios of one chapter (a job pays ~0.4 s of imports: numpy,
-# scipy.linalg, jsonschema, pyarrow), writing each scenario's trace (all its runs) and derived quantities.
-# A changed scenario, or a changed module of its runner or plant, reruns its batch only.
+# One job simulates a batch of consecutive scenarios of one chapter (config.yaml batch.scenarios, 8: a job pays
+# ~0.4 s of imports: numpy, scipy.linalg, jsonschema, pyarrow), writing each scenario's trace (all its runs)
+# and derived quantities. A changed scenario, or a changed module of its runner or plant, reruns its batch only.
 for _batch, _ids in SCENARIO_BATCHES.items():
 
     rule:
