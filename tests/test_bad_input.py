@@ -662,6 +662,26 @@ def test_an_internal_error_is_one_line_without_traceback(project, monkeypatch):
     assert not (project / "out.parquet").exists()
 
 
+def test_an_internal_error_while_writing_names_the_scenarios(project, monkeypatch):
+    import sdfdi.traceio as traceio
+
+    def broken(*args, **kwargs):
+        raise RuntimeError("disk on fire")
+
+    monkeypatch.setattr(traceio, "write_trace", broken)
+    rc, out, err = cli("simulate", project / EX41, project / EX42, "--trace", project / "a.parquet",
+                       project / "b.parquet", "--derived", project / "a.json", project / "b.json")
+    assert rc == 3 and "Traceback" not in err and len(err.strip().splitlines()) == 1, err
+    assert f"error: simulate {project / EX41} {project / EX42}: RuntimeError: disk on fire" in err
+
+
+def test_simulate_needs_a_trace_and_a_derived_file_per_scenario(project):
+    rc, out, err = cli("simulate", project / EX41, project / EX42, "--trace", project / "a.parquet",
+                       "--derived", project / "a.json", project / "b.json")
+    assert rc == 2 and "2 scenarios need as many --trace and --derived files (got 1 and 2)" in err, err
+    assert not (project / "a.parquet").exists() and not (project / "a.json").exists()
+
+
 def test_outputs_respect_the_umask(tmp_path):
     from sdfdi.traceio import atomic_write
 

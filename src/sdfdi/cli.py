@@ -30,9 +30,6 @@ def _simulate(args) -> None:
     from . import scenario as sc
     from .traceio import write_json, write_trace
 
-    if not len(args.scenarios) == len(args.trace) == len(args.derived):
-        raise SystemExit(f"error: {len(args.scenarios)} scenarios need as many --trace and --derived files "
-                         f"(got {len(args.trace)} and {len(args.derived)})")
     loaded = [(path, sc.load(path)) for path in args.scenarios]      # every scenario valid before any output
     for (path, data), trace, derived_file in zip(loaded, args.trace, args.derived):
         result, derived = sc.simulate(data)            # guards: finite values, memory budget (before output)
@@ -154,6 +151,9 @@ def main(argv=None) -> int:
     p.add_argument("--root", default=".", help="project root holding config/ (default: .)")
     p.set_defaults(func=_validate)
     args = parser.parse_args(argv)
+    if args.command == "simulate" and not len(args.scenarios) == len(args.trace) == len(args.derived):
+        parser.error(f"{len(args.scenarios)} scenarios need as many --trace and --derived files "
+                     f"(got {len(args.trace)} and {len(args.derived)})")
 
     from .scenario import ScenarioError
 
@@ -167,7 +167,7 @@ def main(argv=None) -> int:
         return 130
     except Exception as err:     # never a traceback: one line naming the command and its input files
         files = " ".join(str(v if isinstance(v, str) else " ".join(map(str, v))) for k, v in sorted(vars(args).items())
-                         if k in ("scenario", "figures", "documented", "files", "csv") and v)
+                         if k in ("scenarios", "figures", "documented", "files", "csv") and v)
         print(f"error: {args.command} {files}: {type(err).__name__}: {err} (an internal error; "
               "SDFDI_TRACEBACK=1 shows the traceback)", file=sys.stderr)
         if os.environ.get("SDFDI_TRACEBACK"):
